@@ -34,6 +34,9 @@ target_compile_options(df_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -
   -Wno-maybe-uninitialized
   $<$<BOOL:${DF_WARNINGS_AS_ERRORS}>:-Werror>
   $<$<BOOL:${DF_NATIVE}>:-march=native>)
+# -fno-math-errno: nothing here reads errno after sqrt/pow, and without it every sqrt carries a
+# test-and-call for negative arguments (the DEM contact law has four per contact).
+target_compile_options(df_warnings INTERFACE -fno-math-errno)
 
 # A library per concern; the sources of each folder are globbed so that adding a file needs no edit here.
 function(df_module name)

@@ -5,7 +5,8 @@
 // no rolling resistance, dt = 1e-5 s, skin 0.2 d. Phase 1 = steps 0-4000 (fall, first impacts),
 // phase 2 = steps 4000-6000 (dense bed), timed separately.
 // Usage: bench_dem_settling [--threads N] [--steps-scale S] [--repeat R]
-// Prints per phase: spheres, steps, wall time, particle-steps/s; then peak RSS (getrusage).
+// Prints per phase: spheres, steps, wall time, particle-steps/s; a profile of the step (DemSystem
+// timings: integration, rebuilds, force region, force loop per thread); then peak RSS.
 #include <sys/resource.h>
 #include <time.h>
 #include <chrono>
@@ -105,6 +106,12 @@ int main(int argc, char** argv) {
                 "contacts %d max_overlap %.4f top_z_mm %.3f\n",
                 steps2, w2, c2, double(n) * steps2 / w2, bed.rebuild_count() - rebuilds1,
                 bed.contact_count(), bed.max_overlap_ratio(), 1e3 * zmax);
+    const DemTimings& tm = bed.timings();
+    std::printf("  profile (both phases, s): integrate %.3f rebuild %.3f (%d) forces %.3f, force "
+                "loop per thread",
+                tm.integrate, tm.rebuild, bed.rebuild_count(), tm.forces);
+    for (double f : tm.force_thread) std::printf(" %.3f", f);
+    std::printf("\n");
   }
   rusage u{};
   getrusage(RUSAGE_SELF, &u);

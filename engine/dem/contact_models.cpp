@@ -1,5 +1,6 @@
 // Registry of the contact sub-models and the per-pair parameters; see contact_models.h.
 #include "engine/dem/contact_models.h"
+#include <cmath>
 #include <stdexcept>
 #include "engine/dem/restitution_damping.h"
 
@@ -64,6 +65,8 @@ PairParameters make_pair_parameters(const ContactModels& models, const ContactMa
   PairParameters p;
   p.e_eff = 1.0 / (compliance(a) + compliance(b));
   p.g_eff = 1.0 / (shear_compliance(a) + shear_compliance(b));
+  p.stiffness_ratio_t = 4.0 * p.g_eff / p.e_eff;
+  p.damping_ratio_t = std::sqrt(p.stiffness_ratio_t);
   p.friction = friction;
   p.rolling_friction = rolling_friction;
   p.rolling_damping_ratio = rolling_damping_ratio;

@@ -63,6 +63,8 @@ struct PairParameters {
   double rolling_friction = 0.0;  // mu_r (dimensionless, moment arm = mu_r R*)
   double rolling_damping_ratio = 0.3;
   double restitution = 1.0;  // the e that damping_c reproduces
+  double stiffness_ratio_t = 0.0;  // S_t / S_n = 4 G*/E* (Mindlin)
+  double damping_ratio_t = 0.0;    // sqrt(S_t / S_n): c sqrt(m* S_t) = damp_n * this
 };
 
 // Builds the parameters of a pair from its two sides and the chosen models (damping mapping).
@@ -107,16 +109,24 @@ struct ContactResult {
   }
 }
 
+// Component-wise select (a branch-free `c ? a : b` for vectors).
+[[gnu::always_inline]] inline Vec3 select(bool c, const Vec3& a, const Vec3& b) {
+  return Vec3(c ? a.x() : b.x(), c ? a.y() : b.y(), c ? a.z() : b.z());
+}
+
 // A history vector carried into the current tangent plane with its length kept (LAMMPS).
+// Written without branches (selects only) so that batched callers vectorize.
 [[gnu::always_inline]] inline void rotate_into_plane(Vec3& h, const Vec3& n) {
   const double len2 = h.squaredNorm();
-  if (len2 == 0.0) return;
   h -= h.dot(n) * n;
   const double now2 = h.squaredNorm();
-  if (now2 > 0.0) h *= std::sqrt(len2 / now2);
+  const bool rescale = now2 > 0.0;
+  h *= rescale ? std::sqrt(len2 / (rescale ? now2 : 1.0)) : 1.0;
 }
 
 // The contact law: normal + damping + tangential + rolling, updating `spring` over dt.
+// Branches only on the (loop-invariant) model choice; the Coulomb and rolling limits are
+// selects, so that DemSystem's batched force loop vectorizes the same law (one law, one place).
 [[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactModels& models, const PairParameters& p,
                                       const ContactKinematics& k, double dt,
                                       ContactSpring& spring) {
@@ -131,33 +141,33 @@ struct ContactResult {
   Vec3 f = fn * n;
   if (models.tangential == TangentialModel::mindlin) {
     const Vec3 vt = k.v_contact - vn * n;
-    const double ratio = 4.0 * p.g_eff / p.e_eff;
-    const double st = sn * ratio;                                   // 8 G* a = S_n 4 G*/E*
-    const double damp_t = damp_n * std::sqrt(ratio);                // c sqrt(m* S_t)
+    const double st = sn * p.stiffness_ratio_t;   // 8 G* a = S_n 4 G*/E*
+    const double damp_t = damp_n * p.damping_ratio_t;  // c sqrt(m* S_t)
     rotate_into_plane(spring.tangential, n);
     spring.tangential += vt * dt;
     Vec3 ft = -st * spring.tangential - damp_t * vt;
     const double cap = p.friction * fn, ft2 = ft.squaredNorm();
-    if (ft2 > cap * cap) {  // Coulomb: slide, the spring carries the capped force
-      ft *= cap / std::sqrt(ft2);
-      spring.tangential = -(ft + damp_t * vt) / st;
-    }
+    const bool slide = ft2 > cap * cap;  // Coulomb: slide, the spring carries the capped force
+    ft *= slide ? cap / std::sqrt(slide ? ft2 : 1.0) : 1.0;
+    const Vec3 carried = -(1.0 / st) * (ft + damp_t * vt);
+    spring.tangential = select(slide, carried, spring.tangential);
     f += ft;
   }
   out.force = f;
-  if (models.rolling == RollingModel::epsd && p.rolling_friction > 0.0) {
+  if (models.rolling == RollingModel::epsd) {
+    const bool active = p.rolling_friction > 0.0;
     const Vec3 wr = k.w_rel - k.w_rel.dot(n) * n;  // rolling part of the relative rotation
     const double kr = 2.25 * sn * p.rolling_friction * p.rolling_friction * k.r_eff * k.r_eff;
-    rotate_into_plane(spring.rolling, n);
-    spring.rolling -= kr * wr * dt;
-    const double mmax = p.rolling_friction * k.r_eff * fn, m2 = spring.rolling.squaredNorm();
-    if (m2 > mmax * mmax) {  // fully mobilised: plastic, no damping (Ai et al. 2011, f = 0)
-      spring.rolling *= mmax / std::sqrt(m2);
-      out.rolling_moment = spring.rolling;
-    } else {
-      const double eta = 2.0 * p.rolling_damping_ratio * std::sqrt(k.rolling_inertia * kr);
-      out.rolling_moment = spring.rolling - eta * wr;
-    }
+    Vec3 m = spring.rolling;
+    rotate_into_plane(m, n);
+    m -= kr * wr * dt;
+    const double mmax = p.rolling_friction * k.r_eff * fn, m2 = m.squaredNorm();
+    const bool plastic = m2 > mmax * mmax;  // fully mobilised: no damping (Ai et al. 2011, f = 0)
+    m *= plastic ? mmax / std::sqrt(plastic ? m2 : 1.0) : 1.0;
+    const double eta = 2.0 * p.rolling_damping_ratio * std::sqrt(k.rolling_inertia * kr);
+    const Vec3 moment = select(plastic, m, m - eta * wr);
+    spring.rolling = select(active, m, spring.rolling);
+    out.rolling_moment = select(active, moment, Vec3::Zero());
   }
   return out;
 }

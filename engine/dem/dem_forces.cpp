@@ -1,9 +1,11 @@
 // DemSystem per-step work: the Verlet kicks and drift, the force loop (gravity, sphere-sphere
-// over the half list, sphere-wall over each sphere's candidate faces), energies and guards.
-// Threading: the spheres are split into contiguous ranges of about equal pair count (the data
-// are cell-sorted, so a pair's partners have nearby indices); a thread writes its own range
+// over the half list, sphere-wall over the spheres that have candidate faces), energies, guards.
+// Threading: the spheres are split into contiguous ranges of about equal modelled cost (the
+// data are cell-sorted, so a pair's partners have nearby indices); a thread writes its own range
 // directly and any partner beyond it into a private buffer that covers only
 // [range_end, largest partner]; a second pass adds those buffers. No atomics, each pair once.
+// The partition is a function of the state only, so a run is bitwise reproducible for a given
+// thread count.
 #include <omp.h>
 #include <algorithm>
 #include <cmath>
@@ -14,27 +16,41 @@
 
 namespace df {
 
+namespace {
+// Relative costs of the partition model, measured on the settling bed (bench_dem_settling):
+// a listed pair that is not touching ~ 1, a touching contact ~ 8, a sphere's own updates ~ 3.
+constexpr double kSlotCost = 1.0, kContactCost = 8.0, kSphereCost = 3.0;
+}  // namespace
+
 void DemSystem::kick_drift(double dt) {
+  const double clock = omp_get_wtime();
   const Vec3 lo = setup_.domain.min;
   const Vec3 per = period_;
   const Index n = p_.size();
   const bool track = Index(built_at_.size()) == n;
+  const Real* im = inv_mass_.data();
+  const Real* ii = inv_inertia_.data();
+  Vec3* X = p_.position.data();
+  Vec3* V = p_.velocity.data();
+  Vec3* W = p_.angular_velocity.data();
+  const Vec3* F = p_.force.data();
+  const Vec3* T = p_.torque.data();
+  const Vec3* X0 = built_at_.data();
+  const double half = 0.5 * dt;
   double moved2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= kDemParallelMin)
   for (Index i = 0; i < n; ++i) {
-    const double half = 0.5 * dt;
-    Vec3& v = p_.velocity[i];
-    v += half / p_.mass[i] * p_.force[i];
-    p_.angular_velocity[i] += half / p_.inertia[i] * p_.torque[i];
-    Vec3& x = p_.position[i];
-    x += dt * v;
+    V[i] += (half * im[i]) * F[i];
+    W[i] += (half * ii[i]) * T[i];
+    Vec3 x = X[i] + dt * V[i];
     for (int k = 0; k < 3; ++k)
       if (per[k] > 0.0) {
         if (x[k] < lo[k]) x[k] += per[k];
         else if (x[k] >= lo[k] + per[k]) x[k] -= per[k];
       }
+    X[i] = x;
     if (track) {  // displacement since the last neighbour build (minimum image, |d| < L/2)
-      Vec3 d = x - built_at_[i];
+      Vec3 d = x - X0[i];
       for (int k = 0; k < 3; ++k)
         if (per[k] > 0.0) {
           if (d[k] > 0.5 * per[k]) d[k] -= per[k];
@@ -45,43 +61,69 @@ void DemSystem::kick_drift(double dt) {
   }
   moved_bound_ = std::sqrt(moved2);
   last_dt_ = dt;
+  timings_.integrate += omp_get_wtime() - clock;
+}
+
+void DemSystem::kick_range(Index begin, Index end, double dt, double& max_speed2) {
+  const double half = 0.5 * dt;
+  for (Index i = begin; i < end; ++i) {
+    p_.velocity[i] += (half * inv_mass_[i]) * p_.force[i];
+    p_.angular_velocity[i] += (half * inv_inertia_[i]) * p_.torque[i];
+    max_speed2 = std::max(max_speed2, p_.velocity[i].squaredNorm());
+  }
 }
 
 void DemSystem::kick(double dt) {
+  const double clock = omp_get_wtime();
   max_speed2_ = std::max(0.0, dem_max(p_.size(), [&](Index i) {
     const double half = 0.5 * dt;
-    p_.velocity[i] += half / p_.mass[i] * p_.force[i];
-    p_.angular_velocity[i] += half / p_.inertia[i] * p_.torque[i];
+    p_.velocity[i] += (half * inv_mass_[i]) * p_.force[i];
+    p_.angular_velocity[i] += (half * inv_inertia_[i]) * p_.torque[i];
     return p_.velocity[i].squaredNorm();
   }));
+  timings_.integrate += omp_get_wtime() - clock;
 }
 
 void DemSystem::step(double dt) {
   kick_drift(dt);
-  compute_forces();
-  kick(dt);
+  compute_forces(dt);
 }
 
+// Contiguous ranges of equal modelled cost (see kSlotCost): the slots of the half list, the
+// contacts each sphere owned at the last step (sphere_cost_) and a fixed cost per sphere.
 void DemSystem::partition_threads() {
   const int nt = dem_thread_count(p_.size());
   threads_ = nt;
+  steps_since_partition_ = 0;
   const Index n = p_.size();
+  if (Index(sphere_cost_.size()) != n) sphere_cost_.assign(n, 0);
   range_begin_.assign(nt, n);
   range_end_.assign(nt, n);
   private_end_.assign(nt, 0);
-  // balance on pairs + 4 per sphere (wall test, gravity, kicks)
-  const double total = double(half_offset_[n]) + 4.0 * n;
+  wall_begin_.assign(nt, 0);
+  wall_end_.assign(nt, 0);
+  auto weight = [&](Index i) {
+    return kSlotCost * double(half_offset_[i + 1] - half_offset_[i]) +
+           kContactCost * sphere_cost_[i] + kSphereCost;
+  };
+  double total = 0.0;
+  for (Index i = 0; i < n; ++i) total += weight(i);
   Index i = 0;
+  double done = 0.0;
   for (int t = 0; t < nt; ++t) {
     range_begin_[t] = i;
     const double goal = total * (t + 1) / nt;
-    while (i < n && double(half_offset_[i]) + 4.0 * i < goal) ++i;
+    while (i < n && done + 0.5 * weight(i) < goal) done += weight(i++);
     if (t == nt - 1) i = n;
     range_end_[t] = i;
     Index reach = i;
     for (Index k = half_offset_[range_begin_[t]]; k < half_offset_[i]; ++k)
       reach = std::max(reach, half_neighbor_[k] + 1);
     private_end_[t] = reach;
+    wall_begin_[t] = Index(std::lower_bound(wall_spheres_.begin(), wall_spheres_.end(),
+                                            range_begin_[t]) - wall_spheres_.begin());
+    wall_end_[t] = Index(std::lower_bound(wall_spheres_.begin(), wall_spheres_.end(), i) -
+                         wall_spheres_.begin());
   }
   private_force_.resize(nt);
   private_torque_.resize(nt);
@@ -91,18 +133,33 @@ void DemSystem::partition_threads() {
   }
   thread_wall_force_.resize(nt);
   thread_overlap_.resize(nt);
+  thread_speed2_.resize(nt);
   thread_overlap_sphere_.resize(nt);
   thread_contacts_.resize(nt);
+  batches_.resize(nt);
+  timings_.force_thread.resize(std::max<size_t>(timings_.force_thread.size(), nt), 0.0);
 }
 
-void DemSystem::compute_forces() {
-  if (needs_rebuild()) rebuild();
-  if (threads_ != dem_thread_count(p_.size())) partition_threads();
+void DemSystem::compute_forces() { compute_forces(0.0); }
+
+void DemSystem::compute_forces(double kick_dt) {
+  double clock = omp_get_wtime();
+  if (needs_rebuild()) {
+    rebuild();
+    const double now = omp_get_wtime();
+    timings_.rebuild += now - clock;
+    clock = now;
+  }
+  if (threads_ != dem_thread_count(p_.size()) || ++steps_since_partition_ >= kRebalanceSteps)
+    partition_threads();
   const int nt = threads_;
+  double kick_time = 0.0;
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     const int t = omp_get_thread_num();
+    const double start = omp_get_wtime();
     accumulate_range(t, range_begin_[t], range_end_[t]);
+    timings_.force_thread[t] += omp_get_wtime() - start;
 #pragma omp barrier
     // add the other threads' private contributions that fall into this thread's range
     for (int u = 0; u < nt; ++u) {
@@ -114,9 +171,20 @@ void DemSystem::compute_forces() {
         p_.torque[i] += private_torque_[u][i];
       }
     }
+    double speed2 = 0.0;
+    if (kick_dt > 0.0) {
+      const double kick_start = omp_get_wtime();
+      kick_range(range_begin_[t], range_end_[t], kick_dt, speed2);
+      if (t == 0) kick_time = omp_get_wtime() - kick_start;
+    }
+    thread_speed2_[t] = speed2;
   }
+  const double now = omp_get_wtime();
+  timings_.forces += now - clock - kick_time;
+  timings_.integrate += kick_time;
   max_overlap_ratio_ = 0.0;
   contacts_ = 0;
+  if (kick_dt > 0.0) max_speed2_ = 0.0;
   for (int w = 0; w < nwall_; ++w) wall_force_[w].setZero();
   for (int t = 0; t < nt; ++t) {
     if (thread_overlap_[t] > max_overlap_ratio_) {
@@ -124,93 +192,48 @@ void DemSystem::compute_forces() {
       max_overlap_sphere_ = thread_overlap_sphere_[t];
     }
     contacts_ += thread_contacts_[t];
+    if (kick_dt > 0.0) max_speed2_ = std::max(max_speed2_, thread_speed2_[t]);
     for (int w = 0; w < nwall_; ++w) wall_force_[w] += thread_wall_force_[t][w];
   }
 }
 
-// Gravity, then every pair owned by [begin, end), then the walls of those spheres.
+// Gravity, then every pair owned by [begin, end) (dem_pair_forces.cpp), then the walls of those
+// spheres.
 void DemSystem::accumulate_range(int t, Index begin, Index end) {
   Vec3* F = p_.force.data();
   Vec3* T = p_.torque.data();
   Vec3* PF = private_force_[t].data();
   Vec3* PT = private_torque_[t].data();
+  const Vec3 g = setup_.gravity;
+  const Real* M = p_.mass.data();
   for (Index i = begin; i < end; ++i) {
-    F[i] = p_.mass[i] * setup_.gravity;
+    F[i] = M[i] * g;
     T[i].setZero();
   }
-  for (Index i = end; i < private_end_[t]; ++i) {
+  const Index pend = private_end_[t];
+  for (Index i = end; i < pend; ++i) {
     PF[i].setZero();
     PT[i].setZero();
   }
-  const Vec3* X = p_.position.data();
-  const Vec3* V = p_.velocity.data();
-  const Vec3* W = p_.angular_velocity.data();
-  const double* R = p_.radius.data();
-  const double* M = p_.mass.data();
-  const double* I = p_.inertia.data();
-  const std::int32_t* mat = p_.material.data();
-  const double dt = last_dt_;
-  const ContactModels models = setup_.models;
   double worst = 0.0;
   Index worst_sphere = -1, contacts = 0;
-  for (Index i = begin; i < end; ++i) {
-    const Vec3 xi = X[i];
-    const double ri = R[i];
-    for (Index k = half_offset_[i]; k < half_offset_[i + 1]; ++k) {
-      const Index j = half_neighbor_[k];
-      Vec3 d = xi - X[j];
-      for (int a = 0; a < 3; ++a)
-        if (period_[a] > 0.0) {
-          if (d[a] > 0.5 * period_[a]) d[a] -= period_[a];
-          else if (d[a] < -0.5 * period_[a]) d[a] += period_[a];
-        }
-      const double r2 = d.squaredNorm(), rs = ri + R[j];
-      if (r2 >= rs * rs) {
-        if (touching_[k]) {  // contact just ended: its history goes
-          touching_[k] = 0;
-          spring_[k] = ContactSpring{};
-        }
-        continue;
-      }
-      touching_[k] = 1;
-      ContactSpring& spring = spring_[k];
-      const double dist = std::sqrt(r2);
-      ContactKinematics kin;
-      kin.normal = d / dist;
-      kin.overlap = rs - dist;
-      const double ai = ri - 0.5 * kin.overlap, aj = R[j] - 0.5 * kin.overlap;
-      kin.r_eff = ri * R[j] / rs;
-      kin.m_eff = M[i] * M[j] / (M[i] + M[j]);
-      kin.rolling_inertia = std::min(I[i] + M[i] * ri * ri, I[j] + M[j] * R[j] * R[j]);
-      kin.v_contact = V[i] - V[j] - (ai * W[i] + aj * W[j]).cross(kin.normal);
-      kin.w_rel = W[i] - W[j];
-      const ContactResult res = evaluate_contact(models, pair(mat[i], mat[j]), kin, dt, spring);
-      const Vec3 nxf = kin.normal.cross(res.force);
-      F[i] += res.force;
-      T[i] += res.rolling_moment - ai * nxf;
-      Vec3* Fj = j < end ? F : PF;
-      Vec3* Tj = j < end ? T : PT;
-      Fj[j] -= res.force;
-      Tj[j] -= res.rolling_moment + aj * nxf;
-      const double ratio = kin.overlap / std::min(ri, R[j]);
-      if (ratio > worst) {
-        worst = ratio;
-        worst_sphere = i;
-      }
-      ++contacts;
-    }
-  }
+  pair_forces(t, begin, end, worst, worst_sphere, contacts);
+  std::int32_t* cost = sphere_cost_.data();
   std::array<Vec3, 64>& wall_sum = thread_wall_force_[t];
   for (int w = 0; w < nwall_; ++w) wall_sum[w].setZero();
-  for (Index i = begin; i < end; ++i) wall_contacts(i, wall_sum, worst, worst_sphere);
+  for (Index s = wall_begin_[t]; s < wall_end_[t]; ++s) {
+    const Index i = wall_spheres_[s];
+    cost[i] += wall_contacts(i, wall_sum, worst, worst_sphere);
+  }
   thread_overlap_[t] = worst;
   thread_overlap_sphere_[t] = worst_sphere;
   thread_contacts_[t] = contacts;
 }
 
 // Sphere i against its candidate faces; an edge point shared by two faces counts once.
-void DemSystem::wall_contacts(Index i, std::array<Vec3, 64>& wall_sum, double& worst,
-                              Index& worst_sphere) {
+// Returns the number of faces touched.
+int DemSystem::wall_contacts(Index i, std::array<Vec3, 64>& wall_sum, double& worst,
+                             Index& worst_sphere) {
   const int* slot = &wall_face_[size_t(i) * kWallSlots];
   ContactSpring* springs = &wall_spring_[size_t(i) * kWallSlots];
   const auto& faces = walls_.faces();
@@ -250,6 +273,7 @@ void DemSystem::wall_contacts(Index i, std::array<Vec3, 64>& wall_sum, double& w
       worst_sphere = i;
     }
   }
+  return nseen;
 }
 
 double DemSystem::kinetic_energy() const {

@@ -1,6 +1,6 @@
-// DemSystem set-up and neighbour bookkeeping: pair-parameter tables, the rebuild criterion, the
-// cell sort, the half list and the migration of contact history across a rebuild (keyed by the
-// pair of spheres, so it survives reordering), wall candidates per sphere. See dem_system.h.
+// DemSystem set-up: pair-parameter tables from the materials and the contacts table, the time
+// step, history lookup. Neighbour bookkeeping is in dem_neighbors.cpp, the step in
+// dem_forces.cpp. See dem_system.h.
 #include "engine/dem/dem_system.h"
 #include <algorithm>
 #include <cmath>
@@ -17,12 +17,6 @@ const ContactSpec* find_contact(const std::vector<ContactSpec>& table, const std
     if ((c.material_a == a && c.material_b == b) || (c.material_a == b && c.material_b == a))
       return &c;
   return nullptr;
-}
-template <class T>
-void permute(std::vector<T>& v, const std::vector<Index>& order, std::vector<T>& scratch) {
-  scratch.resize(v.size());
-  for (size_t k = 0; k < order.size(); ++k) scratch[k] = v[order[k]];
-  v.swap(scratch);
 }
 }  // namespace
 
@@ -56,6 +50,7 @@ DemSystem::DemSystem(DemSetup setup, WallGeometry walls, DemParticles spheres)
   cutoff_ = dmax;
   grid_.configure(setup_.domain, cutoff_ + skin_, dmax + skin_);
   build_tables();
+  rmin_by_material_ = smallest_radius_by_material(p_, nmat_);
   double v0 = 0.0;
   for (Index i = 0; i < p_.size(); ++i) v0 = std::max(v0, p_.velocity[i].norm());
   const double reach = setup_.domain.length().norm();
@@ -107,7 +102,7 @@ double DemSystem::critical_time_step() const {
   double v_ref = setup_.expected_impact_speed;
   if (v_ref <= 0.0) v_ref = std::sqrt(2.0 * setup_.gravity.norm() * setup_.domain.length().norm());
   v_ref = std::max({v_ref, std::sqrt(max_speed2_), 1e-3});
-  return dem_critical_time_step(p_, setup_.materials, pair_, nmat_, wall_pair_, nwall_, v_ref);
+  return dem_critical_time_step(rmin_by_material_, setup_.materials, pair_, nmat_, wall_pair_, nwall_, v_ref);
 }
 
 double DemSystem::time_step(double factor) const {
@@ -117,153 +112,6 @@ double DemSystem::time_step(double factor) const {
 }
 
 void DemSystem::set_wall_enabled(int wall, bool enabled) { wall_enabled_.at(wall) = enabled; }
-
-// Exact: kick_drift tracks the largest displacement since the last build (Verlet 1967 skin).
-bool DemSystem::needs_rebuild() {
-  if (force_rebuild_ || Index(built_at_.size()) != p_.size()) return true;
-  return moved_bound_ > 0.5 * skin_;
-}
-
-void DemSystem::rebuild() {
-  std::vector<Index>& inverse = count_;  // reused storage: old index -> new index
-  inverse.resize(p_.size());
-  if (setup_.sort_by_cell) {
-    sort_by_cell(inverse);
-  } else {
-    for (Index i = 0; i < p_.size(); ++i) inverse[i] = i;
-  }
-  grid_.build(p_.position.data(), p_.size());
-  PairListOptions opt;
-  opt.radius = cutoff_;
-  opt.skin = skin_;
-  opt.primary_count = p_.size();
-  opt.target_end = p_.size();
-  full_.build(grid_, p_.position.data(), p_.size(), opt);
-  std::swap(old_offset_, half_offset_);
-  std::swap(old_neighbor_, half_neighbor_);
-  std::swap(old_spring_, spring_);
-  std::swap(old_touching_, touching_);
-  build_half_list();
-  migrate_history(inverse);
-  update_wall_candidates();
-  built_at_ = p_.position;
-  moved_bound_ = 0.0;
-  force_rebuild_ = false;
-  threads_ = 0;  // re-partition
-  ++rebuilds_;
-}
-
-void DemSystem::sort_by_cell(std::vector<Index>& inverse) {
-  grid_.build(p_.position.data(), p_.size());
-  perm_ = grid_.order();
-  for (Index k = 0; k < p_.size(); ++k) inverse[perm_[k]] = k;
-  std::vector<Vec3> sv;
-  std::vector<Real> sr;
-  permute(p_.position, perm_, sv);
-  permute(p_.velocity, perm_, sv);
-  permute(p_.angular_velocity, perm_, sv);
-  permute(p_.force, perm_, sv);
-  permute(p_.torque, perm_, sv);
-  permute(p_.radius, perm_, sr);
-  permute(p_.mass, perm_, sr);
-  permute(p_.inertia, perm_, sr);
-  std::vector<std::int32_t> sm;
-  permute(p_.material, perm_, sm);
-  std::vector<Id> si;
-  permute(p_.id, perm_, si);
-  if (!wall_face_.empty()) {  // wall slots move with their sphere
-    std::vector<int> wf(wall_face_.size());
-    std::vector<ContactSpring> ws(wall_spring_.size());
-    for (Index k = 0; k < p_.size(); ++k)
-      for (int s = 0; s < kWallSlots; ++s) {
-        wf[k * kWallSlots + s] = wall_face_[perm_[k] * kWallSlots + s];
-        ws[k * kWallSlots + s] = wall_spring_[perm_[k] * kWallSlots + s];
-      }
-    wall_face_.swap(wf);
-    wall_spring_.swap(ws);
-  }
-  ++reorders_;
-}
-
-// Keeps j > i within r_i + r_j + skin: each pair once, owned by its lower index.
-void DemSystem::build_half_list() {
-  const Index n = p_.size();
-  half_offset_.resize(n + 1);
-  auto keep = [&](Index i, Index j) {
-    if (j <= i) return false;
-    const double reach = p_.radius[i] + p_.radius[j] + skin_;
-    return setup_.domain.delta(p_.position[i], p_.position[j]).squaredNorm() <= reach * reach;
-  };
-  dem_for(n, [&](Index i) {
-    Index c = 0;
-    for (Index k = full_.begin(i); k < full_.end(i); ++k) c += keep(i, full_.neighbor(k));
-    half_offset_[i + 1] = c;
-  });
-  half_offset_[0] = 0;
-  for (Index i = 0; i < n; ++i) half_offset_[i + 1] += half_offset_[i];
-  half_neighbor_.resize(half_offset_[n]);
-  spring_.assign(half_offset_[n], ContactSpring{});
-  touching_.assign(half_offset_[n], 0);
-  dem_for(n, [&](Index i) {
-    Index out = half_offset_[i];
-    for (Index k = full_.begin(i); k < full_.end(i); ++k)
-      if (keep(i, full_.neighbor(k))) half_neighbor_[out++] = full_.neighbor(k);
-    std::sort(half_neighbor_.begin() + half_offset_[i], half_neighbor_.begin() + out);
-  });
-}
-
-// Every spring of a touching slot of the old list is carried to the slot of the same two spheres.
-void DemSystem::migrate_history(const std::vector<Index>& inverse) {
-  if (old_offset_.size() != size_t(p_.size()) + 1) return;
-  dem_for(p_.size(), [&](Index oi) {
-    for (Index k = old_offset_[oi]; k < old_offset_[oi + 1]; ++k) {
-      if (!old_touching_[k]) continue;
-      const Index a = std::min(inverse[oi], inverse[old_neighbor_[k]]);
-      const Index b = std::max(inverse[oi], inverse[old_neighbor_[k]]);
-      const auto first = half_neighbor_.begin() + half_offset_[a];
-      const auto last = half_neighbor_.begin() + half_offset_[a + 1];
-      const auto it = std::lower_bound(first, last, b);
-      if (it != last && *it == b) {
-        spring_[it - half_neighbor_.begin()] = old_spring_[k];
-        touching_[it - half_neighbor_.begin()] = 1;
-      }
-    }
-  });
-}
-
-// Faces within r + skin of each sphere; springs of faces kept from the previous list survive.
-void DemSystem::update_wall_candidates() {
-  const Index n = p_.size();
-  wall_face_.resize(size_t(n) * kWallSlots, -1);
-  wall_spring_.resize(size_t(n) * kWallSlots);
-  const auto& faces = walls_.faces();
-  dem_for(n, [&](Index i) {
-    std::array<std::pair<double, int>, 64> near;
-    int count = 0;
-    for (int f = 0; f < int(faces.size()); ++f) {
-      const FaceContact c = WallGeometry::closest(faces[f], p_.position[i]);
-      if (c.distance < p_.radius[i] + skin_ && c.distance > -p_.radius[i] && count < 64)
-        near[count++] = {c.distance, f};
-    }
-    std::sort(near.begin(), near.begin() + count);
-    count = std::min(count, kWallSlots);
-    int* slot = &wall_face_[size_t(i) * kWallSlots];
-    ContactSpring* spring = &wall_spring_[size_t(i) * kWallSlots];
-    std::array<int, kWallSlots> old_face;
-    std::array<ContactSpring, kWallSlots> old_spring;
-    for (int s = 0; s < kWallSlots; ++s) {
-      old_face[s] = slot[s];
-      old_spring[s] = spring[s];
-      slot[s] = -1;
-      spring[s] = ContactSpring{};
-    }
-    for (int s = 0; s < count; ++s) {
-      slot[s] = near[s].second;
-      for (int o = 0; o < kWallSlots; ++o)
-        if (old_face[o] == slot[s]) spring[s] = old_spring[o];
-    }
-  });
-}
 
 const ContactSpring* DemSystem::pair_history(Id a, Id b) const {
   Index ia = -1, ib = -1;

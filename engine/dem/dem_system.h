@@ -6,18 +6,20 @@
 // loop:  kick_drift(dt)  ->  compute_forces()  ->  [couplings add to particles().force/torque]
 //        ->  kick(dt).  compute_forces() may rebuild the neighbour list, and a rebuild sorts the
 // spheres by cell (indices change; ids and history move with them): see reorder_count().
-// Pairs: CellGrid + PairList (cut-off d_max, skin), compressed to a half list (each pair once)
-// whose slots carry the history; the force loop is split into contiguous per-thread ranges, and
-// writes outside a thread's own range go to a small private buffer reduced afterwards.
+// Pairs: a half list (each pair once) built straight from the CellGrid (cut-off d_max, skin),
+// whose slots carry the history (dem_neighbors.cpp); the force loop is split into contiguous per-thread ranges of
+// about equal modelled cost (list slots, touching contacts and wall contacts of the last step,
+// re-balanced at every rebuild and every kRebalanceSteps), and writes outside a thread's own
+// range go to a small private buffer reduced afterwards. Deterministic for a given thread count.
 #pragma once
 #include <array>
 #include <vector>
 #include "engine/core/domain.h"
 #include "engine/core/types.h"
+#include "engine/dem/contact_batch.h"
 #include "engine/dem/contact_models.h"
 #include "engine/geometry/wall_geometry.h"
 #include "engine/neighbors/cell_grid.h"
-#include "engine/neighbors/pair_list.h"
 #include "engine/particles/dem_particles.h"
 #include "engine/scene/scene.h"
 
@@ -42,6 +44,16 @@ struct DemSetup {
   static DemSetup from_scene(const Scene& scene);
 };
 
+// Wall-clock seconds spent in each part of the step since construction (omp_get_wtime; a few
+// calls per step, negligible). `force_thread` is the force loop of each thread alone: the gap
+// between its largest entry and `forces` is the time threads waited for each other.
+struct DemTimings {
+  double integrate = 0.0;  // kick_drift and kick (or the closing kick inside step())
+  double rebuild = 0.0;    // sort, half list, history migration, wall candidates
+  double forces = 0.0;     // the force region (pairs, walls, private-buffer reduction)
+  std::vector<double> force_thread;
+};
+
 class DemSystem {
  public:
   // Takes the spheres; computes the pair tables and the initial forces (compute_forces()).
@@ -58,7 +70,8 @@ class DemSystem {
   void compute_forces();
   // Second half kick: v += dt/2 F/m, w += dt/2 T/I (F includes what couplings added).
   void kick(double dt);
-  // One full step without couplings.
+  // One full step without couplings: kick_drift, then the forces and the closing kick in one
+  // parallel region (same arithmetic as the three calls, one pass fewer over the spheres).
   void step(double dt);
 
   // min(Rayleigh step, half the Hertz collision time) over spheres and walls (dem_timestep.h).
@@ -77,6 +90,7 @@ class DemSystem {
   // Throws DivergenceError("dem_overlap" | "dem_energy", time, "dem sphere <id>", detail).
   void check_stability(double time) const;
   double max_overlap_ratio() const { return max_overlap_ratio_; }
+  const DemTimings& timings() const { return timings_; }
 
   void set_wall_enabled(int wall, bool enabled);  // e.g. lift a gate
   void request_rebuild() { force_rebuild_ = true; }
@@ -92,7 +106,11 @@ class DemSystem {
 
  private:
   static constexpr int kWallSlots = 6;
+  static constexpr int kRebalanceSteps = 25;
   void build_tables();
+  void compute_forces(double kick_dt);  // kick_dt > 0: also the closing half kick
+  void kick_range(Index begin, Index end, double dt, double& max_speed2);
+  void update_inverse_masses();
   bool needs_rebuild();
   void rebuild();
   void sort_by_cell(std::vector<Index>& inverse);
@@ -101,7 +119,9 @@ class DemSystem {
   void update_wall_candidates();
   void partition_threads();
   void accumulate_range(int thread, Index begin, Index end);
-  void wall_contacts(Index i, std::array<Vec3, 64>& wall_sum, double& worst, Index& worst_sphere);
+  void pair_forces(int thread, Index begin, Index end, double& worst, Index& worst_sphere,
+                   Index& contacts);
+  int wall_contacts(Index i, std::array<Vec3, 64>& wall_sum, double& worst, Index& worst_sphere);
   const PairParameters& pair(int a, int b) const { return pair_[a * nmat_ + b]; }
   const PairParameters& wall_pair(int m, int w) const { return wall_pair_[m * nwall_ + w]; }
 
@@ -114,24 +134,39 @@ class DemSystem {
   Vec3 period_ = Vec3::Zero();  // box length on periodic axes, 0 elsewhere
 
   CellGrid grid_;
-  PairList full_;
   std::vector<Index> half_offset_, half_neighbor_, old_offset_, old_neighbor_, count_;
+  std::vector<std::vector<Index>> thread_pairs_;  // per-thread half-list buffers of a build
+  std::vector<std::int32_t> list_owner_;          // which buffer holds sphere i's list
+  std::vector<Index> list_begin_;                 // where in it
   std::vector<ContactSpring> spring_, old_spring_;
   std::vector<char> touching_, old_touching_;  // slot in contact at the last force evaluation
   std::vector<int> wall_face_;               // kWallSlots per sphere, -1 = empty
   std::vector<ContactSpring> wall_spring_;   // kWallSlots per sphere
+  std::vector<Index> wall_spheres_;          // spheres with >= 1 candidate face, ascending
+  std::vector<Real> inv_mass_, inv_inertia_;  // 1/m, 1/I, in the current sphere order
+  std::vector<std::int32_t> sphere_cost_;    // contacts owned by each sphere at the last step
+  std::vector<Vec3> scratch_vec_;
+  std::vector<Real> scratch_real_;
+  std::vector<std::int32_t> scratch_int_;
+  std::vector<Id> scratch_id_;
+  std::vector<int> scratch_face_;
+  std::vector<ContactSpring> scratch_spring_;
+  std::vector<double> rmin_by_material_;     // smallest radius of each material (time step)
   std::vector<Vec3> built_at_;
   std::vector<Index> perm_;
   double skin_ = 0.0, cutoff_ = 0.0, moved_bound_ = 0.0, last_dt_ = 0.0;
   bool force_rebuild_ = true;
   int rebuilds_ = 0, reorders_ = 0, threads_ = 0;
   Index contacts_ = 0;
+  DemTimings timings_;
 
   // per-thread ranges and private buffers for writes beyond the thread's range
-  std::vector<Index> range_begin_, range_end_, private_end_;
+  std::vector<Index> range_begin_, range_end_, private_end_, wall_begin_, wall_end_;
+  int steps_since_partition_ = 0;
   std::vector<std::vector<Vec3>> private_force_, private_torque_;
   std::vector<std::array<Vec3, 64>> thread_wall_force_;
-  std::vector<double> thread_overlap_;
+  std::vector<ContactBatch> batches_;  // one per thread
+  std::vector<double> thread_overlap_, thread_speed2_;
   std::vector<Index> thread_overlap_sphere_, thread_contacts_;
   std::vector<Vec3> wall_force_;
   double max_overlap_ratio_ = 0.0, max_speed2_ = 0.0, speed_limit2_ = 0.0;

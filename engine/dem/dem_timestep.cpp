@@ -21,13 +21,18 @@ double hertz_collision_time(double r_eff, double m_eff, double e_eff, double spe
   return factor * hertz_max_overlap(r_eff, m_eff, e_eff, speed) / speed;
 }
 
-double dem_critical_time_step(const DemParticles& p, const std::vector<MaterialSpec>& materials,
+std::vector<double> smallest_radius_by_material(const DemParticles& p, int nmat) {
+  std::vector<double> rmin(nmat, std::numeric_limits<double>::max());
+  for (Index i = 0; i < p.size(); ++i)
+    rmin[p.material[i]] = std::min(rmin[p.material[i]], p.radius[i]);
+  return rmin;
+}
+
+double dem_critical_time_step(const std::vector<double>& rmin,
+                              const std::vector<MaterialSpec>& materials,
                               const std::vector<PairParameters>& pair, int nmat,
                               const std::vector<PairParameters>& wall_pair, int nwall,
                               double speed) {
-  std::vector<double> rmin(materials.size(), std::numeric_limits<double>::max());
-  for (Index i = 0; i < p.size(); ++i)
-    rmin[p.material[i]] = std::min(rmin[p.material[i]], p.radius[i]);
   double dt = std::numeric_limits<double>::max();
   for (int m = 0; m < nmat; ++m) {
     if (rmin[m] == std::numeric_limits<double>::max()) continue;

@@ -18,8 +18,12 @@ double rayleigh_time_step(double radius, double density, double youngs_modulus, 
 double hertz_collision_time(double r_eff, double m_eff, double e_eff, double speed);
 double hertz_max_overlap(double r_eff, double m_eff, double e_eff, double speed);
 
-// min(dt_R, t_H/2) over the spheres' materials (tables indexed as in DemSystem).
-double dem_critical_time_step(const DemParticles& p, const std::vector<MaterialSpec>& materials,
+// Smallest radius of each material (index = material; max() where a material has no sphere).
+std::vector<double> smallest_radius_by_material(const DemParticles& p, int nmat);
+// min(dt_R, t_H/2) over the spheres' materials (tables indexed as in DemSystem); rmin from
+// smallest_radius_by_material (radii never change, so DemSystem computes it once).
+double dem_critical_time_step(const std::vector<double>& rmin,
+                              const std::vector<MaterialSpec>& materials,
                               const std::vector<PairParameters>& pair, int nmat,
                               const std::vector<PairParameters>& wall_pair, int nwall,
                               double speed);
