@@ -104,7 +104,9 @@ void DemSystem::build_half_list() {
     };
     const Index c_begin = t == 0 ? 0 : first_cell(n * Index(t) / nt);
     const Index c_end = t == nt - 1 ? ncell : first_cell(n * Index(t + 1) / nt);
-    std::vector<Index>& buf = thread_pairs_[t];
+    // A local vector (its storage reused across builds): the vector objects of the threads sit
+    // in one cache line, and push_back on them in place would false-share it.
+    std::vector<Index> buf = std::move(thread_pairs_[t]);
     buf.clear();
     std::array<Index, 27> adjacent;
     for (Index c = c_begin; c < c_end; ++c) {
@@ -133,6 +135,7 @@ void DemSystem::build_half_list() {
         half_offset_[i + 1] = Index(buf.size()) - from;
       }
     }
+    thread_pairs_[t] = std::move(buf);
   }
   half_offset_[0] = 0;
   for (Index i = 0; i < n; ++i) half_offset_[i + 1] += half_offset_[i];
