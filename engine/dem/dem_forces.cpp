@@ -9,6 +9,7 @@
 #include <omp.h>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include "engine/core/errors.h"
 #include "engine/dem/dem_parallel.h"
@@ -37,8 +38,10 @@ void DemSystem::kick_drift(double dt) {
   const Vec3* T = p_.torque.data();
   const Vec3* X0 = built_at_.data();
   const double half = 0.5 * dt;
-  double moved2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= kDemParallelMin)
+  const Vec3 lo_bound = setup_.domain.min.array() - escape_margin_;
+  const Vec3 hi_bound = setup_.domain.max.array() + escape_margin_;
+  double moved2 = 0.0, excess = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : moved2, excess) if (n >= kDemParallelMin)
   for (Index i = 0; i < n; ++i) {
     V[i] += (half * im[i]) * F[i];
     W[i] += (half * ii[i]) * T[i];
@@ -49,6 +52,8 @@ void DemSystem::kick_drift(double dt) {
         else if (x[k] >= lo[k] + per[k]) x[k] -= per[k];
       }
     X[i] = x;
+    for (int k = 0; k < 3; ++k)  // escape guard: distance beyond the domain on open axes
+      if (per[k] == 0.0) excess = std::max({excess, lo_bound[k] - x[k], x[k] - hi_bound[k]});
     if (track) {  // displacement since the last neighbour build (minimum image, |d| < L/2)
       Vec3 d = x - X0[i];
       for (int k = 0; k < 3; ++k)
@@ -60,16 +65,26 @@ void DemSystem::kick_drift(double dt) {
     }
   }
   moved_bound_ = std::sqrt(moved2);
+  escape_excess_ = excess;
   last_dt_ = dt;
   timings_.integrate += omp_get_wtime() - clock;
 }
+
+namespace {
+// |v|^2, or +inf when v or w is not finite, so that max() reductions carry it to the guard
+// (std::max would drop a NaN).
+inline double guarded_speed2(const Vec3& v, const Vec3& w) {
+  const double s = v.squaredNorm(), q = w.squaredNorm();
+  return (std::isfinite(s) && std::isfinite(q)) ? s : std::numeric_limits<double>::infinity();
+}
+}  // namespace
 
 void DemSystem::kick_range(Index begin, Index end, double dt, double& max_speed2) {
   const double half = 0.5 * dt;
   for (Index i = begin; i < end; ++i) {
     p_.velocity[i] += (half * inv_mass_[i]) * p_.force[i];
     p_.angular_velocity[i] += (half * inv_inertia_[i]) * p_.torque[i];
-    max_speed2 = std::max(max_speed2, p_.velocity[i].squaredNorm());
+    max_speed2 = std::max(max_speed2, guarded_speed2(p_.velocity[i], p_.angular_velocity[i]));
   }
 }
 
@@ -79,7 +94,7 @@ void DemSystem::kick(double dt) {
     const double half = 0.5 * dt;
     p_.velocity[i] += (half * inv_mass_[i]) * p_.force[i];
     p_.angular_velocity[i] += (half * inv_inertia_[i]) * p_.torque[i];
-    return p_.velocity[i].squaredNorm();
+    return guarded_speed2(p_.velocity[i], p_.angular_velocity[i]);
   }));
   timings_.integrate += omp_get_wtime() - clock;
 }
@@ -319,6 +334,24 @@ double DemSystem::contact_elastic_energy() const {
 }
 
 void DemSystem::check_stability(double time) const {
+  auto who = [&](Index i) { return "dem sphere " + std::to_string(i >= 0 ? p_.id[i] : -1); };
+  if (!std::isfinite(max_speed2_)) {
+    for (Index i = 0; i < p_.size(); ++i)
+      if (!p_.velocity[i].allFinite() || !p_.angular_velocity[i].allFinite() ||
+          !p_.position[i].allFinite())
+        throw DivergenceError("non_finite", time, who(i),
+                              "position, velocity or angular velocity is NaN/inf");
+  }
+  if (escape_excess_ > 0.0) {
+    for (Index i = 0; i < p_.size(); ++i)
+      if (!setup_.domain.contains(p_.position[i], escape_margin_)) {
+        const Vec3& x = p_.position[i];
+        throw DivergenceError("escape", time, who(i),
+                              "centre at (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) +
+                                  ", " + std::to_string(x.z()) + ") m is more than d_max = " +
+                                  std::to_string(escape_margin_) + " m outside the domain");
+      }
+  }
   if (max_overlap_ratio_ > setup_.overlap_guard) {
     const Index i = max_overlap_sphere_;
     throw DivergenceError("dem_overlap", time,

@@ -48,6 +48,7 @@ DemSystem::DemSystem(DemSetup setup, WallGeometry walls, DemParticles spheres)
   if (p_.size() == 0) dmin = dmax = 1.0;
   skin_ = setup_.skin > 0.0 ? setup_.skin : std::max(0.2 * dmin, 0.1 * dmax);
   cutoff_ = dmax;
+  escape_margin_ = dmax;
   grid_.configure(setup_.domain, cutoff_ + skin_, dmax + skin_);
   build_tables();
   rmin_by_material_ = smallest_radius_by_material(p_, nmat_);

@@ -87,7 +87,9 @@ class DemSystem {
   double contact_elastic_energy() const;
   // Force exerted by the spheres on each wall (index = wall index), N, from the last compute.
   const std::vector<Vec3>& wall_forces() const { return wall_force_; }
-  // Throws DivergenceError("dem_overlap" | "dem_energy", time, "dem sphere <id>", detail).
+  // Throws DivergenceError("non_finite" | "escape" | "dem_overlap" | "dem_energy", time,
+  // "dem sphere <id>", detail): a NaN/inf velocity or spin; a centre more than d_max outside
+  // the domain on an open axis; an overlap above overlap_guard; a speed above the energy bound.
   void check_stability(double time) const;
   double max_overlap_ratio() const { return max_overlap_ratio_; }
   const DemTimings& timings() const { return timings_; }
@@ -170,6 +172,7 @@ class DemSystem {
   std::vector<Index> thread_overlap_sphere_, thread_contacts_;
   std::vector<Vec3> wall_force_;
   double max_overlap_ratio_ = 0.0, max_speed2_ = 0.0, speed_limit2_ = 0.0;
+  double escape_excess_ = 0.0, escape_margin_ = 0.0;  // largest distance outside the domain, m
   Index max_overlap_sphere_ = -1;
 };
 

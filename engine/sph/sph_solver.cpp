@@ -124,18 +124,19 @@ void SphSolver::advance(double dt) {
 void SphSolver::check_guards(double time) const {
   const Index n = p_.n_material;
   const double margin = par_.kernel.support();
+  // The entity name is built only when a guard trips: no allocation per particle and step.
+  auto who = [&](Index i) { return "SPH particle id " + std::to_string(p_.id[i]); };
   for (Index i = 0; i < n; ++i) {
     const auto& x = p_.position[i];
     const auto& v = p_.velocity[i];
-    const std::string who = "SPH particle id " + std::to_string(p_.id[i]);
     if (!x.allFinite() || !v.allFinite() || !std::isfinite(p_.density[i]))
-      throw DivergenceError("non_finite", time, who, "position, velocity or density is NaN/inf");
+      throw DivergenceError("non_finite", time, who(i), "position, velocity or density is NaN/inf");
     if (!domain_.contains(x, margin))
-      throw DivergenceError("escape", time, who, "left the domain at (" + std::to_string(x.x()) +
+      throw DivergenceError("escape", time, who(i), "left the domain at (" + std::to_string(x.x()) +
                             ", " + std::to_string(x.y()) + ", " + std::to_string(x.z()) + ")");
     const double dev = p_.density[i] / rest_density(i) - 1.0;
     if (std::abs(dev) > par_.density_band)
-      throw DivergenceError("density_band", time, who,
+      throw DivergenceError("density_band", time, who(i),
                             "density deviates " + std::to_string(100.0 * dev) +
                             " % from rest (band +-" + std::to_string(100.0 * par_.density_band) +
                             " %): the weakly compressible assumption broke (raise sound_speed or "

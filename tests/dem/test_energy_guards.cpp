@@ -93,3 +93,39 @@ TEST_CASE("the critical step is the smaller of the Rayleigh step and half the He
   REQUIRE_THROWS_AS(sys.time_step(0.6), std::invalid_argument);
   REQUIRE_THROWS_AS(sys.time_step(0.0), std::invalid_argument);
 }
+
+TEST_CASE("the DEM guards catch a NaN velocity and a sphere that leaves the domain",
+          "[unit][dem]") {
+  MaterialSpec m = dem_material(2500, 1e7, 0.25, 0.5, 0.5);
+  DemSetup s = setup_with(m, box_domain(Vec3::Zero(), Vec3(0.1, 0.1, 0.1)), Vec3(0, 0, -9.81));
+  DemParticles p;
+  p.add(Vec3(0.05, 0.05, 0.05), Vec3::Zero(), 0.002, 2500, 0, 0);
+  p.add(Vec3(0.02, 0.02, 0.09), Vec3(0, 0, 5.0), 0.002, 2500, 0, 7);  // leaves through the top
+  auto guard_of = [](DemSystem& sys, double dt, int steps) -> std::string {
+    try {
+      for (int k = 0; k < steps; ++k) {
+        sys.step(dt);
+        sys.check_stability(k * dt);
+      }
+    } catch (const DivergenceError& e) {
+      CHECK(e.entity().rfind("dem sphere ", 0) == 0);
+      return e.guard() + " on " + e.entity();
+    }
+    return "none";
+  };
+  {
+    DemSystem sys = make_system(s, p);
+    // 0.01 m above the top plus d_max = 4 mm: escapes after ~2.9 ms at 5 m/s, caught by 3.2 ms
+    CHECK(guard_of(sys, 1e-5, 320) == "escape on dem sphere 7");
+  }
+  {
+    DemSystem sys = make_system(s, p);
+    sys.particles().velocity[0].x() = std::numeric_limits<double>::quiet_NaN();
+    CHECK(guard_of(sys, 1e-5, 1) == "non_finite on dem sphere 0");
+  }
+  {
+    DemSystem sys = make_system(s, p);  // a NaN spin alone is caught as well
+    sys.particles().angular_velocity[1].y() = std::numeric_limits<double>::infinity();
+    CHECK(guard_of(sys, 1e-5, 1) == "non_finite on dem sphere 7");
+  }
+}
