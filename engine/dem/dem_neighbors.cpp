@@ -11,6 +11,14 @@
 namespace df {
 
 namespace {
+// Capacity with 25 % headroom: the list and history arrays are swapped with their previous
+// versions at every rebuild and grow as a bed compacts; reallocating them each time costs
+// fresh pages (large blocks are mmapped), 12 ms per rebuild on the 32 768-sphere bed.
+template <class T>
+void reserve_with_headroom(std::vector<T>& v, size_t n) {
+  if (v.capacity() < n) v.reserve(n + n / 4);
+}
+
 template <class T>
 void permute(std::vector<T>& v, const std::vector<Index>& order, std::vector<T>& scratch) {
   scratch.resize(v.size());
@@ -139,9 +147,13 @@ void DemSystem::build_half_list() {
   }
   half_offset_[0] = 0;
   for (Index i = 0; i < n; ++i) half_offset_[i + 1] += half_offset_[i];
-  half_neighbor_.resize(half_offset_[n]);
-  spring_.assign(half_offset_[n], ContactSpring{});
-  touching_.assign(half_offset_[n], 0);
+  const size_t slots = size_t(half_offset_[n]);
+  reserve_with_headroom(half_neighbor_, slots);
+  reserve_with_headroom(spring_, slots);
+  reserve_with_headroom(touching_, slots);
+  half_neighbor_.resize(slots);
+  spring_.assign(slots, ContactSpring{});
+  touching_.assign(slots, 0);
   dem_for(n, [&](Index i) {
     const Index* src = thread_pairs_[list_owner_[i]].data() + list_begin_[i];
     std::copy(src, src + (half_offset_[i + 1] - half_offset_[i]),
