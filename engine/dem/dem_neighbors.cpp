@@ -95,6 +95,7 @@ void DemSystem::build_half_list() {
   const Index n = p_.size();
   const auto& start = grid_.cell_start();
   const auto& order = grid_.order();
+  const auto& cell_of = grid_.cell_of_particle();
   const auto dims = grid_.dims();
   const Index ncell = Index(start.size()) - 1;
   const int nt = dem_thread_count(n);
@@ -117,17 +118,23 @@ void DemSystem::build_half_list() {
     std::vector<Index> buf = std::move(thread_pairs_[t]);
     buf.clear();
     std::array<Index, 27> adjacent;
-    for (Index c = c_begin; c < c_end; ++c) {
-      if (start[c] == start[c + 1]) continue;
-      const int ix = int(c % dims[0]), iy = int((c / dims[0]) % dims[1]),
-                iz = int(c / (Index(dims[0]) * dims[1]));
-      // Sorted by cell, a partner j > i lies in this cell or in one of higher index.
-      int na = 0;
-      grid_.for_each_adjacent_cell(ix, iy, iz, [&](Index cell) {
-        if (cell >= c || !sorted) adjacent[na++] = cell;
-      });
-      for (Index a = start[c]; a < start[c + 1]; ++a) {
-        const Index i = order[a];
+    int na = 0;
+    Index c = -1;
+    // Over the spheres of the thread's cells in cell order: empty cells (most of a flume's
+    // grid) cost nothing; the adjacent cells are found once per occupied cell.
+    for (Index a = start[c_begin]; a < start[c_end]; ++a) {
+      const Index i = order[a];
+      if (cell_of[i] != c) {
+        c = cell_of[i];
+        const int ix = int(c % dims[0]), iy = int((c / dims[0]) % dims[1]),
+                  iz = int(c / (Index(dims[0]) * dims[1]));
+        // Sorted by cell, a partner j > i lies in this cell or in one of higher index.
+        na = 0;
+        grid_.for_each_adjacent_cell(ix, iy, iz, [&](Index cell) {
+          if (cell >= c || !sorted) adjacent[na++] = cell;
+        });
+      }
+      {
         const Index from = Index(buf.size());
         for (int q = 0; q < na; ++q)
           for (Index b = start[adjacent[q]]; b < start[adjacent[q] + 1]; ++b) {

@@ -28,6 +28,9 @@ DemSetup DemSetup::from_scene(const Scene& scene) {
   s.gravity = scene.gravity;
   s.domain = scene.domain;
   s.dt_factor = scene.time.dem_dt_factor;
+  const DemContactModelSpec& m = scene.dem.contact_model;  // names checked by the schema
+  s.models = ContactModels::from_names(m.normal, m.damping, m.tangential, m.rolling);
+  s.rolling_damping_ratio = m.rolling_damping_ratio;
   return s;
 }
 

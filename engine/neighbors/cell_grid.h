@@ -26,6 +26,8 @@ class CellGrid {
 
   const std::vector<Index>& cell_start() const { return cell_start_; }
   const std::vector<Index>& order() const { return order_; }
+  // Cell of each particle (by particle index) at the last build.
+  const std::vector<Index>& cell_of_particle() const { return cell_of_particle_; }
   const std::array<int, 3>& dims() const { return dims_; }
   const Domain& domain() const { return domain_; }
   double cell_size() const { return cell_size_; }

@@ -100,10 +100,17 @@ struct DemSphereSpec {
   Vec3 velocity = Vec3::Zero();
 };
 
+// The contact law's sub-models by name (engine/dem/contact_models.h holds the registry).
+struct DemContactModelSpec {
+  std::string normal = "hertz", damping = "restitution", tangential = "mindlin", rolling = "epsd";
+  double rolling_damping_ratio = 0.3;
+};
+
 struct DemSpec {
   bool enabled = false;
   std::vector<DemPackSpec> packs;
   std::vector<DemSphereSpec> spheres;
+  DemContactModelSpec contact_model;
 };
 
 struct FemLoadSpec {

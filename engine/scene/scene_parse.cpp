@@ -178,6 +178,15 @@ DemSpec parse_dem(const Reader& r) {
   });
   if (d.packs.empty() && d.spheres.empty())
     r.fail("", "no packs and no spheres", "at least one pack or sphere");
+  if (r.has("contact_model")) {
+    const Reader m = r.at("contact_model");
+    DemContactModelSpec& c = d.contact_model;
+    c.normal = m.str("normal", c.normal);
+    c.damping = m.str("damping", c.damping);
+    c.tangential = m.str("tangential", c.tangential);
+    c.rolling = m.str("rolling", c.rolling);
+    c.rolling_damping_ratio = m.num("rolling_damping_ratio", c.rolling_damping_ratio);
+  }
   return d;
 }
 

@@ -2,6 +2,8 @@
 // without overlaps; an unreachable fraction is an InputError at the pack's solid_fraction.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include "engine/core/errors.h"
 #include "engine/dem/dem_builder.h"
 #include "dem_test_util.h"
@@ -66,5 +68,33 @@ TEST_CASE("an unreachable pack fraction is an input error at its solid_fraction"
   } catch (const InputError& e) {
     CHECK(e.pointer() == "/dem/packs/source/solid_fraction");
     CHECK(e.allowed().find("at most about") != std::string::npos);
+  }
+}
+
+TEST_CASE("the scene's DEM contact_model reaches the solver, and its names are the registry's",
+          "[unit][dem]") {
+  using json = nlohmann::json;
+  Scene defaults;
+  DemSetup d = DemSetup::from_scene(defaults);
+  CHECK(d.models.normal == NormalModel::hertz);
+  CHECK(d.models.damping == DampingModel::restitution);
+  CHECK(d.models.tangential == TangentialModel::mindlin);
+  CHECK(d.models.rolling == RollingModel::epsd);
+  CHECK(d.rolling_damping_ratio == 0.3);
+  Scene chosen;
+  chosen.dem.contact_model = {"linear", "tsuji_formula", "none", "none", 0.2};
+  d = DemSetup::from_scene(chosen);
+  CHECK(d.models.normal == NormalModel::linear);
+  CHECK(d.models.damping == DampingModel::tsuji_formula);
+  CHECK(d.models.tangential == TangentialModel::none);
+  CHECK(d.models.rolling == RollingModel::none);
+  CHECK(d.rolling_damping_ratio == 0.2);
+  // the schema's enums list exactly the registry's names, in order
+  std::ifstream in(std::string(DF_SOURCE_DIR) + "/schema/scene.schema.json");
+  const json schema = json::parse(in);
+  const json& props = schema["definitions"]["dem"]["properties"]["contact_model"]["properties"];
+  for (const char* family : {"normal", "damping", "tangential", "rolling"}) {
+    INFO(family);
+    CHECK(props[family]["enum"].get<std::vector<std::string>>() == contact_model_names(family));
   }
 }
