@@ -21,5 +21,11 @@ for name, s in rows.items():
     print(f"{name:28s} wall {s['wall_time_s']:8.1f} s  steps {s['steps']}  spheres {s['counts']['dem']}  fem elements {s['counts']['fem_elements']}")
 r, f = rows.get("jiang2013_rigid_barrier"), rows.get("jiang2013")
 if r and f:
-    print(f"FEM barrier overhead: {100 * (f['wall_time_s'] / r['wall_time_s'] - 1):+.1f} % (limit +15 %)")
+    print(f"FEM barrier overhead, two runs: {100 * (f['wall_time_s'] / r['wall_time_s'] - 1):+.1f} % (limit +15 %)")
+if f and "timings_s" in f:
+    # Within the FEM run itself (immune to the machine's speed drifting between the two runs):
+    # the barrier's subcycles and the grain-barrier coupling against the rest of the step.
+    t = f["timings_s"]; barrier = t["fem"] + t["couplings"]
+    print("FEM run timings (s): " + ", ".join(f"{k} {v:.1f}" for k, v in t.items()))
+    print(f"FEM barrier share of the coupled step: +{100 * barrier / (f['wall_time_s'] - barrier):.1f} % (limit +15 %)")
 PY

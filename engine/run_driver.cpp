@@ -127,7 +127,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
   if (opt.out_dir.empty()) throw std::invalid_argument("run_scene: RunOptions::out_dir is empty");
   if (opt.threads > 0) set_thread_count(opt.threads);
   require_supported(scene, engine_capabilities());
-  Simulation sim(scene);
+  const auto setup_start = std::chrono::steady_clock::now();
+  Simulation sim(scene);  // packs, meshes, factorizations
+  const double setup_s = seconds_since(setup_start);
   HistoryWriter history(history_columns(sim.gauges().columns()));
 
   // 2. The folder, its log and writers.
@@ -181,6 +183,11 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt) {
   s.end_time_s = sim.time();
   s.steps = sim.steps();
   s.wall_time_s = seconds_since(start);
+  const StepTimings& tm = sim.timings();
+  const double stepping = tm.sph + tm.dem + tm.couplings + tm.fem;
+  s.timings = {{"setup", setup_s},     {"sph", tm.sph}, {"dem", tm.dem},
+               {"couplings", tm.couplings}, {"fem", tm.fem},
+               {"output", std::max(0.0, s.wall_time_s - stepping)}};
   s.threads = thread_count();
   s.counts = run_counts(sim.counts());
   s.gauges = history.peaks();

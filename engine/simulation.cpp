@@ -1,5 +1,6 @@
 // The coupled time loop; see simulation.h.
 #include "engine/simulation.h"
+#include <omp.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -85,11 +86,19 @@ double Simulation::initial_time_step() {
 }
 
 double Simulation::step(double limit) {
+  double clock = omp_get_wtime();
+  auto lap = [&clock](double& into) {  // adds the time since the last lap to `into`
+    const double now = omp_get_wtime();
+    into += now - clock;
+    clock = now;
+  };
   // 1. Moving walls: the markers of the FEM surfaces take the bodies' current state.
   for (auto& e : fem_)
     if (e.fluid) e.fluid->move_markers(dt_last_);
+  lap(timings_.couplings);
   // 2. SPH: neighbours, wall extrapolation, rates at the current state.
   if (sph_) sph_->prepare();
+  lap(timings_.sph);
   // 3. Step size: the most restrictive method (the implicit FEM step adapts inside dt), never past the next output time.
   double dt = limit;
   if (sph_) dt = std::min(dt, sph_->stable_time_step());
@@ -100,19 +109,26 @@ double Simulation::step(double limit) {
                           "stable step fell to " + std::to_string(dt) + " s, below 1e-4 of the initial " +
                           std::to_string(dt_initial_) + " s");
   // 4. Loads on the barriers: fluid (reaction of the SPH wall terms).
+  lap(timings_.sph);
   for (auto& e : fem_)
     if (e.fluid) e.fluid_force = e.fluid->transfer_forces();
+  lap(timings_.couplings);
   // 5. Grains: velocity Verlet with the contacts of the new positions, barriers included.
   if (dem_) {
     dem_->kick_drift(dt);
     dem_->compute_forces();
+    lap(timings_.dem);
     for (auto& e : fem_)
       if (e.grains) e.grain_force = e.grains->apply(dt);
+    lap(timings_.couplings);
     dem_->kick(dt);
+    lap(timings_.dem);
   }
   // 6. Advance the other methods over dt.
   if (sph_) sph_->advance(dt);
+  lap(timings_.sph);
   for (auto& e : fem_) advance_fem(e, dt);
+  lap(timings_.fem);
   dt_last_ = dt;
   t_ += dt;
   ++steps_;

@@ -45,6 +45,15 @@ struct FemBodyEntry {
   std::vector<Vec3> impulse, average;
 };
 
+// Wall-clock seconds of each part of the coupled step since construction (omp_get_wtime, a few
+// calls per step): where a run's time goes, and the FEM barrier's share of it (benchmarks.md).
+struct StepTimings {
+  double sph = 0.0;        // neighbours, rates, integration
+  double dem = 0.0;        // kicks, drift, neighbour rebuilds, forces
+  double couplings = 0.0;  // fluid and grain loads on the FEM bodies, marker motion
+  double fem = 0.0;        // the bodies' subcycles (SUNDIALS) and load accumulation
+};
+
 class Simulation {
  public:
   explicit Simulation(const Scene& scene);
@@ -58,6 +67,7 @@ class Simulation {
 
   double time() const { return t_; }
   long long steps() const { return steps_; }
+  const StepTimings& timings() const { return timings_; }
   SceneCountsResolved counts() const;
   const Scene& scene() const { return scene_; }
   const SphSolver* sph() const { return sph_.get(); }
@@ -86,6 +96,7 @@ class Simulation {
   std::vector<Vec3> wall_fluid_force_, wall_grain_force_;
   double t_ = 0.0, dt_initial_ = 0.0;
   long long steps_ = 0;
+  StepTimings timings_;
 };
 
 }  // namespace df

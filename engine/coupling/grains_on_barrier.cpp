@@ -38,6 +38,37 @@ GrainsOnBarrier::GrainsOnBarrier(DemSystem& dem, FemBody& body, const Scene& sce
   for (double r : dem.particles().radius) max_radius_ = std::max(max_radius_, r);
 }
 
+void GrainsOnBarrier::refresh_candidates() {
+  const DemParticles& p = dem_.particles();
+  const Vec3 reach = Vec3::Constant(max_radius_ + 2.0 * dem_.skin());
+  const Vec3 lo = box_lo_ - reach, hi = box_hi_ + reach;
+  candidates_.clear();
+  for (Index i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.position[i];
+    if ((x.array() < lo.array()).any() || (x.array() > hi.array()).any()) continue;
+    for (Index k = 0; k < Index(surfaces_.size()); ++k)
+      if ((x.array() >= (surfaces_[k].lo - reach).array()).all() &&
+          (x.array() <= (surfaces_[k].hi + reach).array()).all())
+        candidates_.push_back({i, k});
+  }
+  candidates_rebuild_ = dem_.rebuild_count();
+  candidates_lo_.resize(surfaces_.size());
+  candidates_hi_.resize(surfaces_.size());
+  for (size_t k = 0; k < surfaces_.size(); ++k) {
+    candidates_lo_[k] = surfaces_[k].lo;
+    candidates_hi_[k] = surfaces_[k].hi;
+  }
+}
+
+bool GrainsOnBarrier::surfaces_moved(double limit) const {
+  if (candidates_lo_.size() != surfaces_.size()) return true;
+  for (size_t k = 0; k < surfaces_.size(); ++k)
+    if ((surfaces_[k].lo - candidates_lo_[k]).cwiseAbs().maxCoeff() > limit ||
+        (surfaces_[k].hi - candidates_hi_[k]).cwiseAbs().maxCoeff() > limit)
+      return true;
+  return false;
+}
+
 void GrainsOnBarrier::refresh_surfaces() {
   corners_.resize(surfaces_.size());
   speeds_.resize(surfaces_.size());
@@ -66,17 +97,21 @@ Vec3 GrainsOnBarrier::apply(double dt) {
   if (corners_.size() != surfaces_.size() || body_.time() != corners_time_) refresh_surfaces();
   const std::vector<Quad>& corners = corners_;
   const std::vector<Quad>& speeds = speeds_;
+  const double half_skin = 0.5 * dem_.skin();
+  if (dem_.rebuild_count() != candidates_rebuild_ || surfaces_moved(half_skin)) refresh_candidates();
   const Vec3 lo = box_lo_, hi = box_hi_;
   DemParticles& p = dem_.particles();
   const ContactModels& models = dem_.setup().models;
   Vec3 total = Vec3::Zero();
   const Vec3 reach = Vec3::Constant(max_radius_);
-  for (Index i = 0; i < p.size(); ++i) {  // serial: few spheres pass the bounding-box test
+  for (const Candidate& cand : candidates_) {  // serial: a few pairs near the body
+    const Index i = cand.sphere;
     const Vec3& x = p.position[i];
     if ((x.array() < (lo - reach).array()).any() || (x.array() > (hi + reach).array()).any()) continue;
     const double r = p.radius[i];
     const SphereState sphere{x, p.velocity[i], p.angular_velocity[i], r, p.mass[i], p.inertia[i]};
-    for (size_t k = 0; k < surfaces_.size(); ++k) {
+    {
+      const size_t k = size_t(cand.surface);
       const Surface& s = surfaces_[k];
       if ((x.array() < (s.lo.array() - r)).any() || (x.array() > (s.hi.array() + r)).any()) continue;
       const QuadPoint c = closest_point_on_quad(corners[k], x);

@@ -49,6 +49,17 @@ class GrainsOnBarrier {
   Vec3 box_lo_ = Vec3::Zero(), box_hi_ = Vec3::Zero();  // of all surface quads
   double corners_time_ = -1.0;                          // body time of the cached corners
   double max_radius_ = 0.0;
+  // (sphere, surface) pairs whose boxes are within max radius + 2 DEM skins, rebuilt when the
+  // DEM rebuilds its lists (indices may change then) or a surface's box moved by half a skin:
+  // between those, no other pair can touch (each sphere moves less than a skin meanwhile).
+  void refresh_candidates();
+  struct Candidate {
+    Index sphere, surface;
+  };
+  std::vector<Candidate> candidates_;
+  int candidates_rebuild_ = -1;
+  std::vector<Vec3> candidates_lo_, candidates_hi_;  // the surfaces' boxes then
+  bool surfaces_moved(double limit) const;
 };
 
 }  // namespace df

@@ -31,6 +31,7 @@ Eigen::VectorXd free_mass(const DofMap& dofs, const Eigen::VectorXd& node_mass) 
 SparseMatrix rayleigh_damping(const Eigen::VectorXd& m, const SparseMatrix& k, const RayleighCoefficients& r) {
   SparseMatrix c = r.beta * k;
   for (Index i = 0; i < m.size(); ++i) c.coeffRef(i, i) += r.alpha * m[i];  // K has its diagonal
+  c.prune(0.0);  // undamped: no stored zeros, so C v costs nothing in the stepper's right-hand side
   return c;
 }
 

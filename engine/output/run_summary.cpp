@@ -47,6 +47,8 @@ void write_summary(const std::string& dir, const RunSummary& s) {
                  {"dem", s.counts.dem},
                  {"fem_nodes", s.counts.fem_nodes},
                  {"fem_elements", s.counts.fem_elements}};
+  j["timings_s"] = nlohmann::json::object();
+  for (const auto& [part, seconds] : s.timings) j["timings_s"][part] = number_or_null(seconds);
   j["gauges"] = gauges_json(s.gauges);
   write_file_atomic((std::filesystem::path(dir) / "summary.json").string(), j.dump(2) + "\n");
 }

@@ -42,12 +42,15 @@ struct RunSummary {
   double wall_time_s = 0.0;       // wall-clock duration of the run
   int threads = 1;                // OpenMP threads used
   RunCounts counts;
+  // Wall seconds by part (extension): setup (scene to first step, not in wall_time_s), then
+  // sph, dem, couplings, fem and output (the rest of wall_time_s: gauges, files, guards).
+  std::vector<std::pair<std::string, double>> timings;
   std::vector<GaugePeak> gauges;  // grouped by gauge name in the JSON, in first-seen order
 };
 
 // Writes DIR/summary.json atomically:
 // {"scene", "status", "message", "end_time_s", "steps", "wall_time_s", "threads",
-//  "counts": {"sph", "dem", "fem_nodes", "fem_elements"},
+//  "counts": {"sph", "dem", "fem_nodes", "fem_elements"}, "timings_s": {"setup", "sph", ...},
 //  "gauges": {"NAME": {"QUANTITY_UNIT": {"peak": value, "time_s": t}}}}
 void write_summary(const std::string& dir, const RunSummary& summary);
 

@@ -50,6 +50,9 @@ class ArkodeStepper final : public Stepper {
   const SecondOrderSystem& system_;
   const Index n_;
   ShiftedOperator shifted_;
+  // Row-major copies of K and C for the products (a row-major sparse product is a dot product
+  // per row, about twice as fast as the column-major scatter; K and C are symmetric).
+  const Eigen::SparseMatrix<Real, Eigen::RowMajor> k_rows_, c_rows_;
   Eigen::VectorXd f_, work_, rhs_, xv_, u_, v_;
   Real t_ = 0;
   long rhs_evaluations_ = 0;
@@ -60,7 +63,8 @@ class ArkodeStepper final : public Stepper {
 };
 
 ArkodeStepper::ArkodeStepper(const SecondOrderSystem& system, const StepperSettings& settings)
-    : system_(system), n_(system.size()), shifted_(system), f_(Eigen::VectorXd::Zero(n_)),
+    : system_(system), n_(system.size()), shifted_(system), k_rows_(system.stiffness()),
+      c_rows_(system.damping()), f_(Eigen::VectorXd::Zero(n_)),
       work_(f_), rhs_(f_), xv_(f_), u_(f_), v_(f_) {
   check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
   y_ = N_VNew_Serial(2 * n_, context_);
@@ -109,8 +113,8 @@ int ArkodeStepper::implicit_rhs(realtype t, N_Vector y, N_Vector ydot, void* sel
   const Eigen::Map<const Eigen::VectorXd> u(N_VGetArrayPointer(y), n), v(N_VGetArrayPointer(y) + n, n);
   Eigen::Map<Eigen::VectorXd> du(N_VGetArrayPointer(ydot), n), dv(N_VGetArrayPointer(ydot) + n, n);
   self.system_.force(t, self.f_);
-  self.work_.noalias() = self.system_.stiffness() * u;
-  self.work_.noalias() += self.system_.damping() * v;
+  self.work_.noalias() = self.k_rows_ * u;
+  if (self.c_rows_.nonZeros() > 0) self.work_.noalias() += self.c_rows_ * v;
   du = v;
   dv = (self.f_ - self.work_).cwiseQuotient(self.system_.mass());
   ++self.rhs_evaluations_;
@@ -124,7 +128,7 @@ int ArkodeStepper::solve_newton_system(SUNLinearSolver ls, SUNMatrix, N_Vector x
   if (!self.shifted_.factorize(gamma)) return SUNLS_PACKAGE_FAIL_REC;
   const Index n = self.n_;
   const Eigen::Map<const Eigen::VectorXd> bu(N_VGetArrayPointer(b), n), bv(N_VGetArrayPointer(b) + n, n);
-  self.rhs_.noalias() = self.system_.stiffness() * bu;
+  self.rhs_.noalias() = self.k_rows_ * bu;
   self.rhs_ = self.system_.mass().cwiseProduct(bv) - gamma * self.rhs_;
   self.shifted_.solve(self.rhs_, self.xv_);
   Eigen::Map<Eigen::VectorXd> xu(N_VGetArrayPointer(x), n), xv(N_VGetArrayPointer(x) + n, n);
