@@ -79,23 +79,20 @@ inline double guarded_speed2(const Vec3& v, const Vec3& w) {
 }
 }  // namespace
 
+// The closing half kick of sphere i; returns its guarded |v|^2.
+inline double DemSystem::kick_sphere(Index i, double half_dt) {
+  p_.velocity[i] += (half_dt * inv_mass_[i]) * p_.force[i];
+  p_.angular_velocity[i] += (half_dt * inv_inertia_[i]) * p_.torque[i];
+  return guarded_speed2(p_.velocity[i], p_.angular_velocity[i]);
+}
+
 void DemSystem::kick_range(Index begin, Index end, double dt, double& max_speed2) {
-  const double half = 0.5 * dt;
-  for (Index i = begin; i < end; ++i) {
-    p_.velocity[i] += (half * inv_mass_[i]) * p_.force[i];
-    p_.angular_velocity[i] += (half * inv_inertia_[i]) * p_.torque[i];
-    max_speed2 = std::max(max_speed2, guarded_speed2(p_.velocity[i], p_.angular_velocity[i]));
-  }
+  for (Index i = begin; i < end; ++i) max_speed2 = std::max(max_speed2, kick_sphere(i, 0.5 * dt));
 }
 
 void DemSystem::kick(double dt) {
   const double clock = omp_get_wtime();
-  max_speed2_ = std::max(0.0, dem_max(p_.size(), [&](Index i) {
-    const double half = 0.5 * dt;
-    p_.velocity[i] += (half * inv_mass_[i]) * p_.force[i];
-    p_.angular_velocity[i] += (half * inv_inertia_[i]) * p_.torque[i];
-    return guarded_speed2(p_.velocity[i], p_.angular_velocity[i]);
-  }));
+  max_speed2_ = std::max(0.0, dem_max(p_.size(), [&](Index i) { return kick_sphere(i, 0.5 * dt); }));
   timings_.integrate += omp_get_wtime() - clock;
 }
 

@@ -112,6 +112,7 @@ class DemSystem {
   void build_tables();
   void compute_forces(double kick_dt);  // kick_dt > 0: also the closing half kick
   void kick_range(Index begin, Index end, double dt, double& max_speed2);
+  double kick_sphere(Index i, double half_dt);
   void update_inverse_masses();
   bool needs_rebuild();
   void rebuild();
