@@ -37,11 +37,12 @@ void PairList::build(const CellGrid& grid, const Vec3* positions, Index count,
   offset_.resize(nt + 1);
   split_.resize(nt);
   count_.resize(nt);
+  const bool secondaries = opt.primary_count < count;  // else the second pass finds nothing
   for_each_particle_dynamic(0, nt, [&](Index t) {
     const Index i = opt.target_begin + t;
     Index n = 0;
     visit_candidates(grid, positions, i, r2, opt, true, [&](Index) { ++n; });
-    visit_candidates(grid, positions, i, r2, opt, false, [&](Index) { ++n; });
+    if (secondaries) visit_candidates(grid, positions, i, r2, opt, false, [&](Index) { ++n; });
     count_[t] = n;
   });
   offset_[0] = 0;
@@ -52,7 +53,8 @@ void PairList::build(const CellGrid& grid, const Vec3* positions, Index count,
     Index k = offset_[t];
     visit_candidates(grid, positions, i, r2, opt, true, [&](Index j) { neighbor_[k++] = j; });
     split_[t] = k;
-    visit_candidates(grid, positions, i, r2, opt, false, [&](Index j) { neighbor_[k++] = j; });
+    if (secondaries)
+      visit_candidates(grid, positions, i, r2, opt, false, [&](Index j) { neighbor_[k++] = j; });
   });
   built_at_.assign(positions, positions + count);
   ++builds_;
