@@ -99,37 +99,32 @@ Vec3 GrainsOnBarrier::apply(double dt) {
   const std::vector<Quad>& speeds = speeds_;
   const double half_skin = 0.5 * dem_.skin();
   if (dem_.rebuild_count() != candidates_rebuild_ || surfaces_moved(half_skin)) refresh_candidates();
-  const Vec3 lo = box_lo_, hi = box_hi_;
   DemParticles& p = dem_.particles();
   const ContactModels& models = dem_.setup().models;
   Vec3 total = Vec3::Zero();
-  const Vec3 reach = Vec3::Constant(max_radius_);
   for (const Candidate& cand : candidates_) {  // serial: a few pairs near the body
     const Index i = cand.sphere;
+    const size_t k = size_t(cand.surface);
     const Vec3& x = p.position[i];
-    if ((x.array() < (lo - reach).array()).any() || (x.array() > (hi + reach).array()).any()) continue;
     const double r = p.radius[i];
+    const Surface& s = surfaces_[k];
+    if ((x.array() < (s.lo.array() - r)).any() || (x.array() > (s.hi.array() + r)).any()) continue;
+    const QuadPoint c = closest_point_on_quad(corners[k], x);
+    if (!(c.distance < r && c.distance > -r)) continue;
     const SphereState sphere{x, p.velocity[i], p.angular_velocity[i], r, p.mass[i], p.inertia[i]};
-    {
-      const size_t k = size_t(cand.surface);
-      const Surface& s = surfaces_[k];
-      if ((x.array() < (s.lo.array() - r)).any() || (x.array() > (s.hi.array() + r)).any()) continue;
-      const QuadPoint c = closest_point_on_quad(corners[k], x);
-      if (!(c.distance < r && c.distance > -r)) continue;
-      const auto n = quad_shape_functions(c.xi, c.eta);
-      Vec3 vs = Vec3::Zero();
-      for (int a = 0; a < 4; ++a) vs += n[a] * speeds[k][a];
-      History& h = springs_[key(p.id[i], s.quad)];
-      if (h.stamp != calls_ - 1) h.spring = ContactSpring{};  // a new contact
-      const SurfaceContactResult res = contact_force_against_plane(
-          models, params_[p.material[i]], sphere, c.point, c.direction, vs, dt, h.spring);
-      if (!res.touching) continue;
-      h.stamp = calls_;
-      p.force[i] += res.force_on_sphere;
-      p.torque[i] += res.torque_on_sphere;
-      body_.add_quad_force(s.quad, c.xi, c.eta, -res.force_on_sphere);
-      total -= res.force_on_sphere;
-    }
+    const auto n = quad_shape_functions(c.xi, c.eta);
+    Vec3 vs = Vec3::Zero();
+    for (int a = 0; a < 4; ++a) vs += n[a] * speeds[k][a];
+    History& h = springs_[key(p.id[i], s.quad)];
+    if (h.stamp != calls_ - 1) h.spring = ContactSpring{};  // a new contact
+    const SurfaceContactResult res = contact_force_against_plane(
+        models, params_[p.material[i]], sphere, c.point, c.direction, vs, dt, h.spring);
+    if (!res.touching) continue;
+    h.stamp = calls_;
+    p.force[i] += res.force_on_sphere;
+    p.torque[i] += res.torque_on_sphere;
+    body_.add_quad_force(s.quad, c.xi, c.eta, -res.force_on_sphere);
+    total -= res.force_on_sphere;
   }
   if (calls_ % purge_interval == 0)
     for (auto it = springs_.begin(); it != springs_.end();)

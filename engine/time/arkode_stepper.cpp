@@ -114,7 +114,7 @@ int ArkodeStepper::implicit_rhs(realtype t, N_Vector y, N_Vector ydot, void* sel
   Eigen::Map<Eigen::VectorXd> du(N_VGetArrayPointer(ydot), n), dv(N_VGetArrayPointer(ydot) + n, n);
   self.system_.force(t, self.f_);
   self.work_.noalias() = self.k_rows_ * u;
-  if (self.c_rows_.nonZeros() > 0) self.work_.noalias() += self.c_rows_ * v;
+  self.work_.noalias() += self.c_rows_ * v;  // an undamped body's C has no entries
   du = v;
   dv = (self.f_ - self.work_).cwiseQuotient(self.system_.mass());
   ++self.rhs_evaluations_;
